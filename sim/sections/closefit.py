@@ -26,7 +26,11 @@ at which a source distribution on the contour is not unique) are removed by an
 extended boundary condition (Ohmatsu 1975): extra source panels on the interior
 waterline -B/2 < y < B/2, z = 0 (the "lid"), and phi = 0 imposed at their midpoints.
 The interior problem then has Dirichlet data on all of its boundary and is unique
-at every frequency, and so is the source density.
+at every frequency, and so is the source density. The lid is needed only where an irregular
+frequency can be near: it is used from nu >= LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B),
+the first irregular frequency of the section's bounding rectangle, which bounds the section's own
+from below (a smaller interior domain has a larger Dirichlet-sloshing eigenvalue); below it, the
+plain method, 2.5 times cheaper and as accurate.
 
 References
 ----------
@@ -61,6 +65,14 @@ from sim.sections.result import (
 DEFAULT_PANELS_PER_HALF: int = 24
 """Default number of panels on the half contour; 24 (with the Richardson step) gives the semicircle coefficients within
 1 % of the converged values up to omega^2 R / g = 2.6 (tests/sim/test_sections_closefit.py)."""
+
+LID_ONSET_FRACTION: float = 0.6
+"""The lid is used at nu >= LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B) the first irregular
+frequency of the section's bounding rectangle (beam B = twice its largest half-breadth, draught T), a lower
+bound of the section's own (the interior Dirichlet-sloshing eigenvalue grows as the domain shrinks). Below
+it the plain Frank method is as accurate: against 96-panel solutions with the lid, within 0.1-0.5 % of each
+coefficient's peak up to 0.8 nu_R, as the 24-panel solution with the lid (box, semicircle, triangle, FV2
+stations; tests/sim/sections/test_sections_closefit.py), for 1/2.5 of the cost."""
 
 CORNER_ANGLE_RAD: float = math.radians(15.0)
 """Turning angle above which an input vertex is kept as a panel node (hard chine, keel corner)."""
@@ -194,6 +206,7 @@ def closefit_section(
     rho: float = RHO_SEA_KG_M3,
     n_panels: int | None = None,
     irregular_frequency_removal: bool = True,
+    lid_onset_fraction: float = LID_ONSET_FRACTION,
 ) -> SectionHydrodynamics:
     """Sway, heave and roll added mass, damping and potentials of a section by Frank's close-fit method.
 
@@ -213,6 +226,10 @@ def closefit_section(
     irregular_frequency_removal : bool
         Add the interior waterline lid (Ohmatsu 1975) so that no irregular frequency
         spoils the result (default True). False gives the plain Frank method.
+    lid_onset_fraction : float
+        With removal on, the lid is used from nu = omega^2 / g >= lid_onset_fraction nu_R,
+        nu_R the bound of the first irregular frequency (see LID_ONSET_FRACTION, the default);
+        0 puts it at every frequency.
 
     Returns
     -------
@@ -244,16 +261,24 @@ def closefit_section(
     ny_, nz_ = _panel_nodes(y, z, n)
     body = ny_ + 1j * nz_
     half_beam = float(y[-1])
-    with_lid = irregular_frequency_removal and half_beam > 1e-9 * scale
-    fine = _solve_half(body, nu, with_lid)
-    coarse = _solve_half(body[::2], nu, with_lid)
-    mid, n_y, n_z, n_4, length, pot_fine = fine
+    # the lid where an irregular frequency can be near: nu_R bounds the first one from below
+    lid_ok = irregular_frequency_removal and half_beam > 1e-9 * scale
+    beam, draught = 2.0 * float(y.max()), float(-z.min())
+    nu_r = (math.pi / beam) / math.tanh(math.pi * draught / beam)
+    with_lid = (nu >= lid_onset_fraction * nu_r) if lid_ok else np.zeros(nu.shape, dtype=bool)
     # Richardson extrapolation: flat constant-strength panels on a curved contour converge
     # as O(h) (the curvature inside each panel is missed), so 2 phi(h) - phi(2h) is O(h^2).
     s_node = np.concatenate(([0.0], np.cumsum(np.abs(np.diff(body)))))
     s_fine = 0.5 * (s_node[:-1] + s_node[1:])
     s_coarse = 0.5 * (s_node[:-2:2] + s_node[2::2])
-    potentials_half = 2.0 * pot_fine - _interpolate_half(s_coarse, coarse[5], s_fine)
+    potentials_half = np.empty((nu.size, 3, body.size - 1), dtype=complex)
+    for lid in (False, True):
+        sel = np.flatnonzero(with_lid == lid)
+        if sel.size:
+            fine = _solve_half(body, nu[sel], lid)
+            coarse = _solve_half(body[::2], nu[sel], lid)
+            mid, n_y, n_z, n_4, length, pot_fine = fine
+            potentials_half[sel] = 2.0 * pot_fine - _interpolate_half(s_coarse, coarse[5], s_fine)
 
     coefs = coefficients_from_potentials(w, potentials_half, n_y, n_z, n_4, length, rho)
     py, pz, pny, pnz, plen, pot = mirror_to_full(mid.real, mid.imag, n_y, n_z, length, potentials_half)

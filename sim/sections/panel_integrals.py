@@ -64,15 +64,19 @@ _BLOCK_ELEMENTS: int = 24_000
 
 
 _LAST_RAYS: list[ExpE1Rays] = []
+_RAYS_KEPT: int = 8
 
 
 def _rays(nu: FloatArray) -> ExpE1Rays:
-    """The evaluator of A = -2 f - 2 pi i e and e for these frequencies; the last one is kept, since
-    every station of a hull is solved on the same grid."""
-    if _LAST_RAYS and _LAST_RAYS[0].nu.shape == nu.shape and np.array_equal(_LAST_RAYS[0].nu, nu):
-        return _LAST_RAYS[0]
+    """The evaluator of A = -2 f - 2 pi i e and e for these frequencies; the last few are kept, since
+    the stations of a hull are solved on the same grid (in one or two groups: without and with the lid)."""
+    for k, rays in enumerate(_LAST_RAYS):
+        if rays.nu.shape == nu.shape and np.array_equal(rays.nu, nu):
+            _LAST_RAYS.insert(0, _LAST_RAYS.pop(k))
+            return rays
     rays = ExpE1Rays(nu, -2.0, -2j * np.pi)
-    _LAST_RAYS[:] = [rays]
+    _LAST_RAYS.insert(0, rays)
+    del _LAST_RAYS[_RAYS_KEPT:]
     return rays
 
 

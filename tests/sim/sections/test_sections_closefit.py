@@ -48,7 +48,7 @@ def test_lid_does_not_change_regular_results() -> None:
     # Away from irregular frequencies the lid must not alter the exterior solution; the two
     # discretisations differ only by panel error near the waterline: 0.3 % of the peak.
     omega = np.sqrt(np.linspace(0.05, 1.5, 12) * G)
-    on = closefit_section(CIRCLE_Y, CIRCLE_Z, omega)
+    on = closefit_section(CIRCLE_Y, CIRCLE_Z, omega, lid_onset_fraction=0.0)   # the lid at every frequency
     off = closefit_section(CIRCLE_Y, CIRCLE_Z, omega, irregular_frequency_removal=False)
     for q in ("a22", "b22", "a33", "b33"):
         a, b = getattr(on, q), getattr(off, q)
