@@ -70,9 +70,9 @@ LID_ONSET_FRACTION: float = 0.6
 """The lid is used at nu >= LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B) the first irregular
 frequency of the section's bounding rectangle (beam B = twice its largest half-breadth, draught T), a lower
 bound of the section's own (the interior Dirichlet-sloshing eigenvalue grows as the domain shrinks). Below
-it the plain Frank method is as accurate: against 96-panel solutions with the lid, within 0.1-0.5 % of each
-coefficient's peak up to 0.8 nu_R, as the 24-panel solution with the lid (box, semicircle, triangle, FV2
-stations; tests/sim/sections/test_sections_closefit.py), for 1/2.5 of the cost."""
+it the plain Frank method is as accurate: against 96-panel solutions with the lid, within 0.08-0.60 % of each
+coefficient's peak up to 0.8 nu_R, the 24-panel solution with the lid within 0.08-0.46 % (box, semicircle,
+triangle: tests/sim/sections/test_sections_closefit.py; FV2 stations 0.01-0.5 %), for 1/2.5 of the cost."""
 
 CORNER_ANGLE_RAD: float = math.radians(15.0)
 """Turning angle above which an input vertex is kept as a panel node (hard chine, keel corner)."""

@@ -141,3 +141,31 @@ def test_negative_half_breadth_raises() -> None:
 def test_non_positive_frequency_raises(omega: list[float]) -> None:
     with pytest.raises(ValueError, match="strictly positive"):
         closefit_section(BOX_Y, BOX_Z, omega)
+
+
+TRIANGLE_Y = np.array([0.0, 1.0])
+TRIANGLE_Z = np.array([-1.0, 0.0])
+
+
+@pytest.mark.parametrize("case", ["box", "semicircle", "triangle"])
+def test_plain_method_below_the_lid_onset_is_as_accurate(case: str) -> None:
+    # Below 0.6 nu_R (nu_R = (pi/B) coth(pi T/B) bounds the first irregular frequency from below)
+    # the solver drops the lid. Against 96-panel solutions with the lid everywhere (converged to
+    # ~1e-4), the 24-panel plain solutions up to 0.8 nu_R are within 0.60 % of each peak (box a33;
+    # 0.08-0.40 % elsewhere), the 24-panel solutions with the lid within 0.46 % (box a33): the
+    # lid buys nothing there. 0.8 % leaves room for the panel error alone, not for a spike (> 10 %).
+    y, z = {"box": (BOX_Y, BOX_Z), "semicircle": (CIRCLE_Y, CIRCLE_Z), "triangle": (TRIANGLE_Y, TRIANGLE_Z)}[case]
+    beam, draught = 2.0 * y.max(), -z.min()
+    nu_r = (np.pi / beam) / np.tanh(np.pi * draught / beam)
+    omega = np.sqrt(np.array([0.05, 0.2, 0.4, 0.59, 0.61, 0.7, 0.8]) * nu_r * G)
+    ref = closefit_section(y, z, omega, n_panels=96, lid_onset_fraction=0.0)
+    auto = closefit_section(y, z, omega)
+    plain = closefit_section(y, z, omega, irregular_frequency_removal=False)
+    lid = closefit_section(y, z, omega, lid_onset_fraction=0.0)
+    for q in ("a22", "b22", "a33", "b33"):
+        r = getattr(ref, q)
+        peak = np.max(np.abs(r))
+        assert np.max(np.abs(getattr(plain, q) - r)) <= 0.008 * peak, q
+        # the automatic choice: plain below the onset, the lid from it on
+        assert np.array_equal(getattr(auto, q)[:4], getattr(plain, q)[:4]), q
+        assert np.array_equal(getattr(auto, q)[4:], getattr(lid, q)[4:]), q
