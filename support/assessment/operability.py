@@ -38,6 +38,7 @@ from sim.response.fast_response import FastResponse
 from sim.response.grid_records import GridSea, MomentArrays
 from sim.strip.rao import StripModel
 from sim.strip.rao_basis import RaoBasis
+from sim.strip.resonance_grid import refined_grid, roll_resonance
 from sim.hull.vessel import Vessel
 from support.assessment.criteria import Evaluator, evaluators, required_keys
 from support.files.criteria import CriteriaSet
@@ -46,7 +47,8 @@ from support.files.scatter import ScatterDiagram
 FloatArray = NDArray[np.float64]
 
 DEFAULT_OMEGA = np.arange(0.15, 3.5001, 0.025)
-"""Wave frequencies of the basis for an assessment (rad/s)."""
+"""Wave frequencies of the basis for an assessment (rad/s), refined at the vessel's zero-speed roll
+resonance when none is given (:func:`sim.strip.resonance_grid.refined_grid`)."""
 HS_BRACKET_M = (1e-3, 1e3)
 SIGMA_BRACKET_RAD_S = (1e-7, 50.0)
 ROOT_RTOL = 1e-7
@@ -114,7 +116,7 @@ def build_fast_response(vessel: Vessel, speeds_m_s: Sequence[float], criteria: C
                         heading_offset_rad: float = 0.0, all_quantities: bool = False) -> FastResponse:
     """Strip model -> RAO basis at the given speeds -> FastResponse with what the criteria need."""
     m = model if model is not None else StripModel(vessel, section_method=section_method)
-    w = DEFAULT_OMEGA if omega is None else np.asarray(omega, dtype=float)
+    w = refined_grid(DEFAULT_OMEGA, roll_resonance(m)) if omega is None else np.asarray(omega, dtype=float)
     basis = RaoBasis.build(m, speeds_m_s=np.asarray(speeds_m_s, dtype=float), omega=w,
                            heading_step_deg=heading_step_deg)
     keys = None

@@ -1,7 +1,7 @@
 """Building, and caching, a vessel's strip model and RAO basis.
 
 Solving the RAO basis of a fishing vessel on the advisor's grid (speeds every knot up to the
-service speed, headings every 5 deg, 96 frequencies) takes several seconds; the runner, the
+service speed, headings every 5 deg, 96 frequencies refined at the roll resonance) takes several seconds; the runner, the
 advisor and the tests need the same basis many times. It is kept in memory for the process and on
 disk (``$SEAKEEP_CACHE`` or ``$XDG_CACHE_HOME/seakeep`` or ``~/.cache/seakeep``) in an ``.npz``
 whose name is a hash of everything it depends on: the vessel file's bytes, the grid, the section
@@ -22,11 +22,15 @@ import numpy as np
 from sim.constants import KNOT_M_S
 from sim.strip.rao import StripModel
 from sim.strip.rao_basis import RaoBasis
+from sim.strip.resonance_grid import refined_grid, roll_resonance
 from sim.hull.vessel import Vessel
 
 SOLVER_SOURCES = ("sim/strip", "sim/sections", "sim/roll_damping", "sim/hull")
 DEFAULT_OMEGA = np.linspace(0.15, 3.5, 96)
-"""Wave frequencies of the basis (rad/s): covers FV1's spectra down to Tp 3 s and up to Tp 30 s."""
+"""Wave frequencies of the basis (rad/s): covers FV1's spectra down to Tp 3 s and up to Tp 30 s. The
+basis itself is on this grid refined at the vessel's zero-speed roll resonance
+(:func:`sim.strip.resonance_grid.refined_grid`), so that the advisor's sums over frequencies keep a
+lightly damped roll peak (FV2: 96 -> 115 frequencies)."""
 HEADING_STEP_DEG = 5.0
 
 _MEMORY: dict[str, tuple[StripModel | None, RaoBasis]] = {}
@@ -65,14 +69,17 @@ def speed_grid_m_s(vessel: Vessel, extra_kn: tuple[float, ...] = ()) -> np.ndarr
 
 def get_basis(vessel: Vessel, vessel_file: Path | None, *, section_method: str = "closefit",
               extra_speeds_kn: tuple[float, ...] = (), omega: np.ndarray = DEFAULT_OMEGA,
-              use_disk: bool = True) -> RaoBasis:
-    """The vessel's RAO basis on the advisor's grid, from memory, disk, or solved now."""
+              use_disk: bool = True, refine_roll_resonance: bool = True) -> RaoBasis:
+    """The vessel's RAO basis on the advisor's grid, from memory, disk, or solved now.
+
+    ``omega`` (rad/s) is refined at the zero-speed roll resonance unless ``refine_roll_resonance``
+    is False; the basis's own ``omega`` is the grid it was solved on."""
     speeds = speed_grid_m_s(vessel, extra_speeds_kn)
     h = hashlib.sha256()
     h.update((vessel_file.read_bytes() if vessel_file is not None else repr(vessel).encode()))
     h.update(speeds.tobytes())
     h.update(np.asarray(omega, dtype=float).tobytes())
-    h.update(f"{section_method}|{HEADING_STEP_DEG}|{_solver_hash()}".encode())
+    h.update(f"{section_method}|{HEADING_STEP_DEG}|{_solver_hash()}|refined={refine_roll_resonance}".encode())
     key = h.hexdigest()[:24]
     if key in _MEMORY:
         return _MEMORY[key][1]
@@ -86,7 +93,8 @@ def get_basis(vessel: Vessel, vessel_file: Path | None, *, section_method: str =
             basis = None
     if basis is None:
         model = StripModel(vessel, section_method=section_method)
-        basis = RaoBasis.build(model, speeds_m_s=speeds, omega=omega, heading_step_deg=HEADING_STEP_DEG)
+        grid = refined_grid(omega, roll_resonance(model)) if refine_roll_resonance else np.asarray(omega, dtype=float)
+        basis = RaoBasis.build(model, speeds_m_s=speeds, omega=grid, heading_step_deg=HEADING_STEP_DEG)
         if use_disk:
             try:
                 path.parent.mkdir(parents=True, exist_ok=True)
