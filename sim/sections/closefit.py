@@ -27,7 +27,7 @@ extended boundary condition (Ohmatsu 1975): extra source panels on the interior
 waterline -B/2 < y < B/2, z = 0 (the "lid"), and phi = 0 imposed at their midpoints.
 The interior problem then has Dirichlet data on all of its boundary and is unique
 at every frequency, and so is the source density. The lid is needed only where an irregular
-frequency can be near: it is used from nu >= LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B),
+frequency can be near: it is used from nu = LID_ONSET_FRACTION nu_R (blended in over +-0.1 nu_R), nu_R = (pi / B) coth(pi T / B),
 the first irregular frequency of the section's bounding rectangle, which bounds the section's own
 from below (a smaller interior domain has a larger Dirichlet-sloshing eigenvalue); below it, the
 plain method, 2.5 times cheaper and as accurate.
@@ -67,12 +67,16 @@ DEFAULT_PANELS_PER_HALF: int = 24
 1 % of the converged values up to omega^2 R / g = 2.6 (tests/sim/test_sections_closefit.py)."""
 
 LID_ONSET_FRACTION: float = 0.6
-"""The lid is used at nu >= LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B) the first irregular
+"""The lid is used from about nu = LID_ONSET_FRACTION nu_R, nu_R = (pi / B) coth(pi T / B) the first irregular
 frequency of the section's bounding rectangle (beam B = twice its largest half-breadth, draught T), a lower
 bound of the section's own (the interior Dirichlet-sloshing eigenvalue grows as the domain shrinks). Below
 it the plain Frank method is as accurate: against 96-panel solutions with the lid, within 0.08-0.60 % of each
 coefficient's peak up to 0.8 nu_R, the 24-panel solution with the lid within 0.08-0.46 % (box, semicircle,
 triangle: tests/sim/sections/test_sections_closefit.py; FV2 stations 0.01-0.5 %), for 1/2.5 of the cost."""
+LID_BLEND_HALF_WIDTH: float = 0.1
+"""The two discretisations differ by their panel error (up to 0.46 % of a peak on FV2's stations), so the
+lid's share grows linearly from 0 at (LID_ONSET_FRACTION - 0.1) nu_R to 1 at (LID_ONSET_FRACTION + 0.1) nu_R
+(both solved there): the coefficients have no step for the database's interpolation to see."""
 
 CORNER_ANGLE_RAD: float = math.radians(15.0)
 """Turning angle above which an input vertex is kept as a panel node (hard chine, keel corner)."""
@@ -227,9 +231,10 @@ def closefit_section(
         Add the interior waterline lid (Ohmatsu 1975) so that no irregular frequency
         spoils the result (default True). False gives the plain Frank method.
     lid_onset_fraction : float
-        With removal on, the lid is used from nu = omega^2 / g >= lid_onset_fraction nu_R,
-        nu_R the bound of the first irregular frequency (see LID_ONSET_FRACTION, the default);
-        0 puts it at every frequency.
+        With removal on, the lid is used from nu = omega^2 / g = lid_onset_fraction nu_R,
+        nu_R the bound of the first irregular frequency, blended in linearly over
+        +-LID_BLEND_HALF_WIDTH nu_R (see LID_ONSET_FRACTION, the default); 0 puts it at every
+        frequency.
 
     Returns
     -------
@@ -253,6 +258,8 @@ def closefit_section(
     scale = max(float(y.max()), float(-z.min()), 0.0)
     if float(y.max()) <= 1e-9 * max(scale, 1.0) or float(-z.min()) <= 1e-9 * max(scale, 1.0):
         return zero_result(w, "closefit", "section of zero beam or zero draught: all coefficients are zero")
+    if not (math.isfinite(lid_onset_fraction) and lid_onset_fraction >= 0.0):
+        raise ValueError(f"lid_onset_fraction must be a finite number >= 0, got {lid_onset_fraction!r}")
     n = DEFAULT_PANELS_PER_HALF if n_panels is None else int(n_panels)
     if n < 2:
         raise ValueError(f"n_panels must be at least 2, got {n_panels!r}")
@@ -265,20 +272,26 @@ def closefit_section(
     lid_ok = irregular_frequency_removal and half_beam > 1e-9 * scale
     beam, draught = 2.0 * float(y.max()), float(-z.min())
     nu_r = (math.pi / beam) / math.tanh(math.pi * draught / beam)
-    with_lid = (nu >= lid_onset_fraction * nu_r) if lid_ok else np.zeros(nu.shape, dtype=bool)
+    if not lid_ok:
+        share = np.zeros(nu.shape)
+    elif lid_onset_fraction == 0.0:
+        share = np.ones(nu.shape)
+    else:
+        share = np.clip((nu / nu_r - lid_onset_fraction + LID_BLEND_HALF_WIDTH) / (2.0 * LID_BLEND_HALF_WIDTH),
+                        0.0, 1.0)
     # Richardson extrapolation: flat constant-strength panels on a curved contour converge
     # as O(h) (the curvature inside each panel is missed), so 2 phi(h) - phi(2h) is O(h^2).
     s_node = np.concatenate(([0.0], np.cumsum(np.abs(np.diff(body)))))
     s_fine = 0.5 * (s_node[:-1] + s_node[1:])
     s_coarse = 0.5 * (s_node[:-2:2] + s_node[2::2])
-    potentials_half = np.empty((nu.size, 3, body.size - 1), dtype=complex)
-    for lid in (False, True):
-        sel = np.flatnonzero(with_lid == lid)
+    potentials_half = np.zeros((nu.size, 3, body.size - 1), dtype=complex)
+    for lid, sel in ((False, np.flatnonzero(share < 1.0)), (True, np.flatnonzero(share > 0.0))):
         if sel.size:
             fine = _solve_half(body, nu[sel], lid)
             coarse = _solve_half(body[::2], nu[sel], lid)
             mid, n_y, n_z, n_4, length, pot_fine = fine
-            potentials_half[sel] = 2.0 * pot_fine - _interpolate_half(s_coarse, coarse[5], s_fine)
+            weight = (share[sel] if lid else 1.0 - share[sel])[:, None, None]
+            potentials_half[sel] += weight * (2.0 * pot_fine - _interpolate_half(s_coarse, coarse[5], s_fine))
 
     coefs = coefficients_from_potentials(w, potentials_half, n_y, n_z, n_4, length, rho)
     py, pz, pny, pnz, plen, pot = mirror_to_full(mid.real, mid.imag, n_y, n_z, length, potentials_half)

@@ -124,7 +124,7 @@ def refined_grid(base: FloatArray, resonance: RollResonance | None) -> FloatArra
 
     Steps of g within +-CORE_HALF_WIDTHS g of the peak, growing by GROWTH outwards until they reach
     the base grid's local step; the base nodes inside that window are replaced, so that no step
-    anywhere exceeds the base grid's. Nothing changes
+    exceeds the base grid's by more than g/2, nor is shorter than g/2. The ends stay the base grid's. Nothing changes
     where g is already at least the base step, or for a peak outside the base grid.
     """
     w = np.asarray(base, dtype=float).ravel()
@@ -151,6 +151,17 @@ def refined_grid(base: FloatArray, resonance: RollResonance | None) -> FloatArra
     left, right = sides
     lo, hi = float(left[-1]), float(right[-1])
     keep = (w < lo) | (w > hi)          # steps stay at most the base step at the window's edges
+    keep[[0, -1]] = True                # the grid's span is the base grid's
     inner = np.concatenate((left[::-1], [wr], right))
     inner = inner[(inner > w[0]) & (inner < w[-1])]
-    return np.unique(np.concatenate((w[keep], inner)))
+    merged = np.unique(np.concatenate((w[keep], inner)))
+    # a node closer than g/2 to the one before it is dropped (a graded point that lands next to a
+    # kept base node): the step there grows by g/2 at most, and no step is shorter than g/2
+    out = [merged[0]]
+    for x in merged[1:-1]:
+        if x - out[-1] >= 0.5 * g:
+            out.append(x)
+    if merged[-1] - out[-1] < 0.5 * g and len(out) > 1:
+        out.pop()
+    out.append(merged[-1])
+    return np.array(out)

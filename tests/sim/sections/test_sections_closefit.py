@@ -166,6 +166,26 @@ def test_plain_method_below_the_lid_onset_is_as_accurate(case: str) -> None:
         r = getattr(ref, q)
         peak = np.max(np.abs(r))
         assert np.max(np.abs(getattr(plain, q) - r)) <= 0.008 * peak, q
-        # the automatic choice: plain below the onset, the lid from it on
-        assert np.array_equal(getattr(auto, q)[:4], getattr(plain, q)[:4]), q
-        assert np.array_equal(getattr(auto, q)[4:], getattr(lid, q)[4:]), q
+        # the automatic choice: plain up to 0.5 nu_R, the lid from 0.7 nu_R, blended linearly between
+        a, p, li = getattr(auto, q), getattr(plain, q), getattr(lid, q)
+        share = np.array([0.0, 0.0, 0.0, 0.45, 0.55, 1.0, 1.0])
+        assert np.allclose(a, (1.0 - share) * p + share * li, rtol=1e-12, atol=1e-12 * peak), q
+
+
+@pytest.mark.parametrize("case", ["box", "semicircle"])
+def test_no_step_in_the_coefficients_where_the_lid_comes_in(case: str) -> None:
+    # Plain and lid solutions differ by their panel error (0.2-0.5 % of a peak). Switched at one
+    # frequency, that is a step: second differences of 1.1e-4 to 2.4e-3 of the peak on a sweep every
+    # 0.001 nu_R (measured, box a22 the largest). Blended in over 0.5-0.7 nu_R, only kinks are left
+    # at the blend's ends: at most 5e-5 (box a22; 4e-6 to 2e-5 for the others).
+    y, z = {"box": (BOX_Y, BOX_Z), "semicircle": (CIRCLE_Y, CIRCLE_Z)}[case]
+    nu_r = (np.pi / 2.0) / np.tanh(np.pi / 2.0)
+    res = closefit_section(y, z, np.sqrt(np.linspace(0.4, 0.8, 401) * nu_r * G))
+    for q in ("a22", "b22", "a33", "b33"):
+        assert _roughness(getattr(res, q)) < 1e-4, q
+
+
+def test_lid_onset_fraction_must_be_finite_and_not_negative() -> None:
+    for bad in (-0.1, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="lid_onset_fraction"):
+            closefit_section(CIRCLE_Y, CIRCLE_Z, [1.0], lid_onset_fraction=bad)

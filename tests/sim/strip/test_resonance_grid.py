@@ -53,11 +53,19 @@ def test_the_refined_grid_keeps_the_base_outside_its_window_and_never_coarsens()
     res = RollResonance(0.7280, 0.0016)
     w = refined_grid(BASE, res)
     assert np.all(np.diff(w) > 0.0) and w[0] == BASE[0] and w[-1] == BASE[-1]
-    assert np.max(np.diff(w)) <= np.max(np.diff(BASE)) * (1.0 + 1e-12)
+    assert np.max(np.diff(w)) <= np.max(np.diff(BASE)) + 0.5 * res.half_width_rad_s
     near = np.abs(w - res.omega_rad_s) <= 4.0 * res.half_width_rad_s
     assert np.max(np.diff(w[near])) <= res.half_width_rad_s * (1.0 + 1e-9)
     outside = np.abs(BASE - res.omega_rad_s) > 0.15
     assert np.all(np.isin(BASE[outside], w))
+    # anywhere on the grid, near its ends too: the ends kept, no step shorter than g/2 or longer
+    # than the base step plus g/2
+    for c in np.linspace(BASE[0] + 0.001, BASE[-1] - 0.001, 2001):
+        for g in (0.0016, 0.012, 0.03):
+            v = refined_grid(BASE, RollResonance(float(c), g))
+            d = np.diff(v)
+            assert v[0] == BASE[0] and v[-1] == BASE[-1], (c, g)
+            assert d.min() >= 0.5 * g * (1.0 - 1e-9) and d.max() <= BASE[1] - BASE[0] + 0.5 * g + 1e-12, (c, g)
     # nothing to refine: a band at least a base step wide, no resonance, a peak off the grid
     for r in (RollResonance(0.728, 0.04), None, RollResonance(5.0, 0.001)):
         assert np.array_equal(refined_grid(BASE, r), BASE)
