@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sim.strip.rao import StripModel
-from sim.strip.rao_basis import AMPLITUDE_PROBES_RAD
+from sim.strip.rao_basis import AMPLITUDE_PROBES_RAD, RaoBasis
 
 FloatArray = NDArray[np.float64]
 
@@ -116,7 +116,7 @@ def _half_width(w: FloatArray, r: FloatArray, k: int) -> float:
         return float(w[a] + (level - r[a]) * (w[b] - w[a]) / (r[b] - r[a]))
     left = cross(i, i + 1) if r[i] <= level else float(w[0])
     right = cross(j - 1, j) if r[j] <= level else float(w[-1])
-    return max(0.5 * (right - left), float(w[1] - w[0]))
+    return max(0.5 * (right - left), 0.5 * float(w[min(k + 1, w.size - 1)] - w[max(k - 1, 0)]))
 
 
 def refined_grid(base: FloatArray, resonance: RollResonance | None) -> FloatArray:
@@ -165,3 +165,27 @@ def refined_grid(base: FloatArray, resonance: RollResonance | None) -> FloatArra
         out.pop()
     out.append(merged[-1])
     return np.array(out)
+
+
+def roll_band_of_basis(basis: RaoBasis, speed_m_s: float) -> RollResonance | None:
+    """The beam-sea roll peak and half width read off a basis (rad/s): the row of the basis speed
+    nearest ``speed_m_s``, heading 90 deg, the RAO with the amplitude-independent damping (h0).
+    On a grid refined at the resonance (:func:`refined_grid`) the band is resolved; on a coarser
+    one the half width is at least the local step. None when the peak is at an end of the grid."""
+    w = basis.omega
+    iu = int(np.argmin(np.abs(basis.speeds_m_s - speed_m_s)))
+    ib = int(np.argmin(np.abs(basis.headings_rad - 0.5 * math.pi)))
+    r = np.abs(basis.h0[iu, ib, :, 3])
+    k = int(np.argmax(r))
+    if k == 0 or k == w.size - 1 or not np.isfinite(r[k]):
+        return None
+    half = _half_width(w, r, k)
+    return RollResonance(float(w[k]), max(half, 0.5 * float(min(w[k] - w[k - 1], w[k + 1] - w[k]))))
+
+
+def components_in_band(omega_rad_s: FloatArray, band: RollResonance) -> int:
+    """How many wave components have their frequency within the band's half-power width,
+    omega_r - g <= w <= omega_r + g (a lightly damped roll needs a few there: with none or one, one
+    component's amplitude and place decide the roll)."""
+    w = np.asarray(omega_rad_s, dtype=float)
+    return int(np.count_nonzero(np.abs(w - band.omega_rad_s) <= band.half_width_rad_s))

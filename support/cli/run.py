@@ -73,6 +73,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     basis = get_basis(scenario.vessel, scenario.vessel_path, section_method=args.section_method,
                       extra_speeds_kn=tuple(leg.speed_kn for leg in scenario.legs))
+    _note_sparse_seas(scenario, basis)
     if args.compare:
         from support.runtime.compare_report import write_compare_report
 
@@ -97,6 +98,19 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.rrd is not None:
         _write_rrd(out, args.rrd)
     return 0
+
+
+def _note_sparse_seas(scenario, basis) -> None:  # noqa: ANN001
+    """A note on stderr for each sea of the time line too sparse in the ship's roll band (at the first leg's speed)."""
+    from sim.constants import KNOT_M_S
+    from sim.strip.resonance_grid import roll_band_of_basis
+    from support.runtime.runner import sea_timeline
+    from support.runtime.sea_notes import sparse_roll_band_notes
+
+    band = roll_band_of_basis(basis, scenario.legs[0].speed_kn * KNOT_M_S)
+    sea = sea_timeline(scenario, float(basis.omega[-1]))
+    for line in sparse_roll_band_notes(sea.components, band, [f"the sea at t = {e.t_s:g} s" for e in scenario.sea]):
+        print(line, file=sys.stderr)
 
 
 def _write_rrd(recording: Path, rrd: Path) -> None:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+import sys
 from pathlib import Path
 
 
@@ -151,9 +152,15 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     sea = _sea_within_nyquist(systems, args, disc, dt, speed, vessel.gravity_m_s2)
     comps = sea.components[0]
     model = StripModel(vessel, section_method=args.method)
-    basis = RaoBasis.build(model, speeds_m_s=np.array([speed]),
-                           omega=basis_omega(float(comps.omega.min()), float(comps.omega.max())),
-                           heading_step_deg=BASIS_HEADING_STEP_DEG)
+    from sim.strip.resonance_grid import refined_grid, roll_resonance
+
+    grid = refined_grid(basis_omega(float(comps.omega.min()), float(comps.omega.max())), roll_resonance(model))
+    basis = RaoBasis.build(model, speeds_m_s=np.array([speed]), omega=grid, heading_step_deg=BASIS_HEADING_STEP_DEG)
+    from sim.strip.resonance_grid import roll_band_of_basis
+    from support.runtime.sea_notes import sparse_roll_band_notes
+
+    for line in sparse_roll_band_notes(sea.components, roll_band_of_basis(basis, speed), ["the sea"]):
+        print(line, file=sys.stderr)
     roll_mode, roll_model = _roll_model(args, vessel, basis)
     engine = MotionEngine(basis, sea, points=vessel.points, dt_s=dt, course_deg=0.0, speed_m_s=speed,
                           roll=roll_mode, nonlinear_roll=roll_model)
