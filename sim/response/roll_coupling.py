@@ -112,19 +112,29 @@ class RollLayer:
 
     def _small_wave_state(self, basis: RaoBasis, sea: SeaTimeline, t0: float, psi: float, u: float, x0: float,
                           y0: float) -> tuple[float, float]:
-        """(roll, rate) of X4 (roll_setup.roll_transfer) summed over the sea entries in force at t0."""
+        """(roll, rate) at t0 of the linear roll of the sea entries in force, X4 with the quadratic damping
+        stochastically linearised over their components (roll_setup.equivalent_roll_transfer): the
+        roll the equation settles to, without the transient a start from rest rings with (1/(zeta w0),
+        700 s for FV2). The small-wave X4 (B1 alone) starts a lightly damped ship off that roll near
+        resonance, with a transient as long (`seakeep simulate` FV2 beam-on, Hs 1 m, Tp 8.6 s,
+        short-crested, seed 1 capsized 3 s in from it)."""
         gains = sea.gains(np.array([t0]))
-        roll, rate = 0.0, 0.0
+        om, beta, we, amp, phase = [], [], [], [], []
         for e in sea.active(t0, t0):
             c = sea.components[e]
-            beta = np.mod(c.direction_rad - psi, 2.0 * np.pi)
-            x4 = self.model.roll_transfer(basis, c.omega, beta, u)
-            we = basis.encounter(c.omega, beta, u)
-            phase = c.omega * t0 - c.wavenumber * (x0 * np.cos(c.direction_rad) + y0 * np.sin(c.direction_rad)) + c.phase_rad
-            z = float(gains[e][0]) * c.amplitude_m * x4 * np.exp(1j * phase)
-            roll += float(np.sum(z.real))
-            rate += float(np.sum((1j * we * z).real))
-        return roll, rate
+            b = np.mod(c.direction_rad - psi, 2.0 * np.pi)
+            om.append(c.omega)
+            beta.append(b)
+            we.append(basis.encounter(c.omega, b, u))
+            amp.append(float(gains[e][0]) * c.amplitude_m)
+            phase.append(c.omega * t0 - c.wavenumber * (x0 * np.cos(c.direction_rad) + y0 * np.sin(c.direction_rad))
+                         + c.phase_rad)
+        if not om:
+            return 0.0, 0.0
+        a = np.concatenate(amp)
+        x4, _ = self.model.equivalent_roll_transfer(basis, np.concatenate(om), np.concatenate(beta), u, 0.5 * a * a)
+        z = a * x4 * np.exp(1j * np.concatenate(phase))
+        return float(np.sum(z.real)), float(np.sum((1j * np.concatenate(we) * z).real))
 
     def apply(self, raw: SampleBlock, n_out: int) -> SampleBlock:
         """The outputs (n_out columns) of the next samples, from the engine's rows of those samples

@@ -158,6 +158,38 @@ class NonlinearRoll:
         we = basis.encounter(w, b, speed_m_s)
         return _condensed_moment(basis, w, b, speed_m_s) / self.condensed_impedance(self._floored(we, w), speed_m_s)
 
+    def equivalent_roll_transfer(self, basis: RaoBasis, omega: ArrayLike, heading_rad: ArrayLike, speed_m_s: float,
+                                 variance_m2: ArrayLike) -> tuple[ComplexArray, float]:
+        """(X4 (rad/m), sigma (rad/s)): the roll RAO with the quadratic damping stochastically linearised
+        over components of these elevation variances (m^2),
+
+            X4 = F_r / (Z_r + i w_e B_eq),  B_eq = sqrt(8 / pi) sigma B2,  sigma^2 = sum var |w_e X4|^2
+
+        (Roberts 1982: the equivalent linear damping of B2 phi' |phi'| for a Gaussian roll velocity of
+        RMS sigma). sigma is the unique root (the right side decreases in sigma), by bisection to 1e-6.
+        The small-wave X4 of :meth:`roll_transfer` is the limit of vanishing variance."""
+        w = np.asarray(omega, dtype=float)
+        b = np.asarray(heading_rad, dtype=float)
+        var = np.asarray(variance_m2, dtype=float)
+        we = basis.encounter(w, b, speed_m_s)
+        f_r = _condensed_moment(basis, w, b, speed_m_s)
+        z_r = self.condensed_impedance(self._floored(we, w), speed_m_s)
+        b2 = math.sqrt(8.0 / math.pi) * self.coefficients_at(speed_m_s).quadratic_damping_n_m_s2
+
+        def rate(sigma: float) -> float:
+            x = f_r / (z_r + 1j * we * b2 * sigma)
+            return float(np.sqrt(np.sum(var * np.abs(we * x) ** 2)))
+
+        lo, hi = 0.0, rate(0.0)
+        while hi - lo > 1e-6 * max(hi, 1e-12):
+            mid = 0.5 * (lo + hi)
+            if rate(mid) > mid:
+                lo = mid
+            else:
+                hi = mid
+        sigma = 0.5 * (lo + hi)
+        return f_r / (z_r + 1j * we * b2 * sigma), sigma
+
     def forcing_transfer(self, basis: RaoBasis, omega: ArrayLike, wavenumber: ArrayLike, heading_rad: ArrayLike,
                          speed_m_s: float) -> ComplexArray:
         """(3, n) rows per unit amplitude: M4 (N m), the effective wave's p and q (m) (roll_forcing's rows)."""

@@ -96,8 +96,12 @@ def test_large_waves_differ_with_the_sign_of_the_gz_curve():
     """FV2 (GZ max at 12 deg): read from gz_curve, its GZ at 10 and 15 deg lies below GM sin(phi)
     (a softening spring), so the effective roll frequency falls with amplitude, towards a sea whose
     peak is below w0: in a narrow-band (gamma 7) long-crested beam sea peaked at 0.8 w0, Hs 1 m (roll
-    5 deg RMS, peaks 25 deg) the nonlinear roll exceeds the linear by more than 10 % (measured 73 %;
-    18 % at Hs 0.5 m), although its quadratic damping alone would make it smaller. Not asserted:
+    5 deg RMS, peaks 25 deg) the nonlinear roll exceeds the linear by more than 10 % (measured 116 %;
+    39 and 49 % for seeds 2 and 3), although its quadratic damping alone would make it smaller. The
+    sea has 2000 components, so that FV2's roll band (+-0.0016 rad/s at rest) holds several: with
+    150 (and, before session 5, the roll started from its small-wave state) the ratio was 0.8-2.1
+    from one seed and 10-minute window to the next. Not asserted (measured with 150 components,
+    before session 5):
     the mirror case, a sea above w0 (1.25 w0), where softening should give less roll, measured
     +0.6 % (Hs 0.5 m) and +6 % (Hs 1 m): the spectrum's tail below its peak, nearer the softened
     resonance, outweighs it in an irregular sea."""
@@ -106,7 +110,7 @@ def test_large_waves_differ_with_the_sign_of_the_gz_curve():
     gz = gz_curve(st.vessel.hull, mass_condition(st.vessel), h).gz_fluid_m
     assert np.all(gz < st.surface.gm_m * np.sin(h))                         # softening
     w0 = st.coefficients.natural_frequency_rad_s
-    sea = _sea(1.0, 2.0 * math.pi / (0.8 * w0), None, n_f=150, gamma=7.0)
+    sea = _sea(1.0, 2.0 * math.pi / (0.8 * w0), None, n_f=2000, gamma=7.0)
     lin, nl, eng = _pair("fv2", sea, 12000)
     assert not eng.capsized
     assert nl.displacement[600:, 3].std() > 1.10 * lin.displacement[600:, 3].std()
