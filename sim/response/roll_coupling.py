@@ -44,7 +44,7 @@ ComplexArray = NDArray[np.complex128]
 ROLL = 3
 _ROW = {q: i for i, q in enumerate(POINT_QUANTITIES)}
 INITIAL_STATE_FRACTION: float = 0.5
-"""The run starts from the small-wave roll state at t0 unless that is beyond this fraction of the
+"""The run starts from the settled linear roll state at t0 (RollLayer._settled_state) unless that is beyond this fraction of the
 capsize angle (then from rest)."""
 
 
@@ -81,7 +81,7 @@ class RollLayer:
     dt_s, t0_s : float  the engine's step and first time (s)
     psi0_rad, speed0_m_s, x0_m, y0_m : the initial track state
     g : float
-    roll0_rad : float or None  released from this roll at rest; None: the small-wave state at t0
+    roll0_rad : float or None  released from this roll at rest; None: the settled linear state at t0
     """
 
     def __init__(self, model: NonlinearRoll, basis: RaoBasis, sea: SeaTimeline, points: Sequence[PointOfInterest], *,
@@ -91,7 +91,7 @@ class RollLayer:
         self.points = tuple(points)
         self.g = float(g)
         if roll0_rad is None:
-            roll0, rate0 = self._small_wave_state(basis, sea, t0_s, psi0_rad, speed0_m_s, x0_m, y0_m)
+            roll0, rate0 = self._settled_state(basis, sea, t0_s, psi0_rad, speed0_m_s, x0_m, y0_m)
             if abs(roll0) >= INITIAL_STATE_FRACTION * model.capsize_angle_rad:
                 roll0, rate0 = 0.0, 0.0
         else:
@@ -110,7 +110,7 @@ class RollLayer:
     def capsize_time_s(self) -> float | None:
         return self.integrator.capsize_time_s
 
-    def _small_wave_state(self, basis: RaoBasis, sea: SeaTimeline, t0: float, psi: float, u: float, x0: float,
+    def _settled_state(self, basis: RaoBasis, sea: SeaTimeline, t0: float, psi: float, u: float, x0: float,
                           y0: float) -> tuple[float, float]:
         """(roll, rate) at t0 of the linear roll of the sea entries in force, X4 with the quadratic damping
         stochastically linearised over their components (roll_setup.equivalent_roll_transfer): the

@@ -45,6 +45,15 @@ MAX_EQUIVALENT_AMPLITUDE_RAD: float = np.radians(45.0)
 LATERAL = np.array([False, True, False, True, False, True])
 
 
+def amplitude_split(model: StripModel, omega_e: FloatArray, speed_m_s: float) -> tuple[FloatArray, FloatArray]:
+    """(D, B1): the viscous roll damping as B1 + D phi_a (N m s/rad, N m s/rad^2), Ikeda's (or the
+    vessel's method's) damping evaluated at the two AMPLITUDE_PROBES_RAD and split linearly, both >= 0."""
+    lo = model.viscous_roll_damping(omega_e, speed_m_s, AMPLITUDE_PROBES_RAD[0])
+    hi = model.viscous_roll_damping(omega_e, speed_m_s, AMPLITUDE_PROBES_RAD[1])
+    slope = np.maximum((hi - lo) / (AMPLITUDE_PROBES_RAD[1] - AMPLITUDE_PROBES_RAD[0]), 0.0)
+    return slope, np.maximum(lo - slope * AMPLITUDE_PROBES_RAD[0], 0.0)
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class RaoBasis:
     """RAO basis on speeds x headings (full circle) x frequencies.
@@ -90,13 +99,10 @@ class RaoBasis:
         U, B, W = np.meshgrid(u_grid, half, w, indexing="ij")
         g = model.g
         we = model.floored(W - W * W * U * np.cos(B) / g, W)
-        b_lo = np.empty_like(we)
-        b_hi = np.empty_like(we)
+        slope = np.empty_like(we)
+        b1 = np.empty_like(we)
         for i, ui in enumerate(u_grid):
-            b_lo[i] = model.viscous_roll_damping(we[i], float(ui), AMPLITUDE_PROBES_RAD[0])
-            b_hi[i] = model.viscous_roll_damping(we[i], float(ui), AMPLITUDE_PROBES_RAD[1])
-        slope = np.maximum((b_hi - b_lo) / (AMPLITUDE_PROBES_RAD[1] - AMPLITUDE_PROBES_RAD[0]), 0.0)
-        b1 = np.maximum(b_lo - slope * AMPLITUDE_PROBES_RAD[0], 0.0)
+            slope[i], b1[i] = amplitude_split(model, we[i], float(ui))
         flat = (W.ravel(), B.ravel(), U.ravel())
         # RAOs and the response to a unit roll moment (F = e4) from the same impedance
         h0, u_resp = model.solve(*flat, b1.ravel(), with_roll_response=True)

@@ -8,11 +8,13 @@ a lightly damped resonance |H|^2 is close to a Lorentzian of half width at half 
 
 b = 2 pi (w_r - w_0) / h the offset of the peak from a node (Poisson summation). The exact integral
 is pi: the sum is off by up to 1 / sinh(a) relatively, 9 % at h = 2 g, 0.4 % at h = g. A small
-fishing vessel at zero speed without bilge keels has a roll half-power band 2 g of 0.004 rad/s
-(FV2), against the advisor's 0.035 rad/s steps: its roll is then missed by 30-50 % in beam seas
+fishing vessel at zero speed without bilge keels has a roll half-power band 2 g of 0.003 rad/s
+(FV2), against the advisor's 0.035 rad/s steps: its roll is then missed by 30-52 % in beam seas
 (Hs 0.5-4 m, measured against a 20 times finer grid). The grid built here keeps the base grid and
-puts steps of g (the band's half width) within 2 g of the peak, then steps growing by
-GROWTH per step back to the base step: a = 2 pi at the peak, 0.4 % at most.
+puts steps of g (the band's half width) within CORE_HALF_WIDTHS g = 4 g of the peak, then steps
+growing by GROWTH per step back to the base step: a = 2 pi at the peak; with the trapezoid on the
+flanks, where the steps grow, the Lorentzian's sum is within 1.5 % of pi at any position (1.1 %
+measured, tests/sim/strip/test_resonance_grid.py).
 
 The peak and its band are those of the zero-speed roll RAO with the amplitude-independent
 damping (the least damping the ship can have; the stochastic linearisation only widens the
@@ -29,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sim.strip.rao import StripModel
-from sim.strip.rao_basis import AMPLITUDE_PROBES_RAD, RaoBasis
+from sim.strip.rao_basis import RaoBasis, amplitude_split
 
 FloatArray = NDArray[np.float64]
 
@@ -59,10 +61,7 @@ def _roll_rao(model: StripModel, omega: FloatArray) -> FloatArray:
     w = np.asarray(omega, dtype=float)
     beam = np.full(w.shape, 0.5 * math.pi)
     zero = np.zeros(w.shape)
-    lo = model.viscous_roll_damping(w, 0.0, AMPLITUDE_PROBES_RAD[0])
-    hi = model.viscous_roll_damping(w, 0.0, AMPLITUDE_PROBES_RAD[1])
-    slope = np.maximum((hi - lo) / (AMPLITUDE_PROBES_RAD[1] - AMPLITUDE_PROBES_RAD[0]), 0.0)
-    b1 = np.maximum(lo - slope * AMPLITUDE_PROBES_RAD[0], 0.0)
+    _, b1 = amplitude_split(model, w, 0.0)
     return np.abs(model.solve(w, beam, zero, b1)[:, 3])
 
 
@@ -119,6 +118,11 @@ def _half_width(w: FloatArray, r: FloatArray, k: int) -> float:
     return max(0.5 * (right - left), 0.5 * float(w[min(k + 1, w.size - 1)] - w[max(k - 1, 0)]))
 
 
+def refined_grid_for(model: StripModel, base: FloatArray) -> FloatArray:
+    """The base grid (rad/s) refined at the model's zero-speed roll resonance (the two steps above)."""
+    return refined_grid(base, roll_resonance(model))
+
+
 def refined_grid(base: FloatArray, resonance: RollResonance | None) -> FloatArray:
     """The base grid (rad/s, increasing) with the resonance resolved (see the module docstring).
 
@@ -171,7 +175,7 @@ def roll_band_of_basis(basis: RaoBasis, speed_m_s: float) -> RollResonance | Non
     """The beam-sea roll peak and half width read off a basis (rad/s): the row of the basis speed
     nearest ``speed_m_s``, heading 90 deg, the RAO with the amplitude-independent damping (h0).
     On a grid refined at the resonance (:func:`refined_grid`) the band is resolved; on a coarser
-    one the half width is at least the local step. None when the peak is at an end of the grid."""
+    one the half width is at least half the two steps around the peak. None when the peak is at an end of the grid."""
     w = basis.omega
     iu = int(np.argmin(np.abs(basis.speeds_m_s - speed_m_s)))
     ib = int(np.argmin(np.abs(basis.headings_rad - 0.5 * math.pi)))
@@ -179,8 +183,7 @@ def roll_band_of_basis(basis: RaoBasis, speed_m_s: float) -> RollResonance | Non
     k = int(np.argmax(r))
     if k == 0 or k == w.size - 1 or not np.isfinite(r[k]):
         return None
-    half = _half_width(w, r, k)
-    return RollResonance(float(w[k]), max(half, 0.5 * float(min(w[k] - w[k - 1], w[k + 1] - w[k]))))
+    return RollResonance(float(w[k]), _half_width(w, r, k))
 
 
 def components_in_band(omega_rad_s: FloatArray, band: RollResonance) -> int:

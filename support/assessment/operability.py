@@ -38,7 +38,7 @@ from sim.response.fast_response import FastResponse
 from sim.response.grid_records import GridSea, MomentArrays
 from sim.strip.rao import StripModel
 from sim.strip.rao_basis import RaoBasis
-from sim.strip.resonance_grid import refined_grid, roll_resonance
+from sim.strip.resonance_grid import refined_grid_for
 from sim.hull.vessel import Vessel
 from support.assessment.criteria import Evaluator, evaluators, required_keys
 from support.files.criteria import CriteriaSet
@@ -116,7 +116,7 @@ def build_fast_response(vessel: Vessel, speeds_m_s: Sequence[float], criteria: C
                         heading_offset_rad: float = 0.0, all_quantities: bool = False) -> FastResponse:
     """Strip model -> RAO basis at the given speeds -> FastResponse with what the criteria need."""
     m = model if model is not None else StripModel(vessel, section_method=section_method)
-    w = refined_grid(DEFAULT_OMEGA, roll_resonance(m)) if omega is None else np.asarray(omega, dtype=float)
+    w = refined_grid_for(m, DEFAULT_OMEGA) if omega is None else np.asarray(omega, dtype=float)
     basis = RaoBasis.build(m, speeds_m_s=np.asarray(speeds_m_s, dtype=float), omega=w,
                            heading_step_deg=heading_step_deg)
     keys = None

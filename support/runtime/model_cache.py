@@ -22,7 +22,7 @@ import numpy as np
 from sim.constants import KNOT_M_S
 from sim.strip.rao import StripModel
 from sim.strip.rao_basis import RaoBasis
-from sim.strip.resonance_grid import refined_grid, roll_resonance
+from sim.strip.resonance_grid import refined_grid_for
 from sim.hull.vessel import Vessel
 
 SOLVER_SOURCES = ("sim/strip", "sim/sections", "sim/roll_damping", "sim/hull")
@@ -93,7 +93,7 @@ def get_basis(vessel: Vessel, vessel_file: Path | None, *, section_method: str =
             basis = None
     if basis is None:
         model = StripModel(vessel, section_method=section_method)
-        grid = refined_grid(omega, roll_resonance(model)) if refine_roll_resonance else np.asarray(omega, dtype=float)
+        grid = refined_grid_for(model, omega) if refine_roll_resonance else np.asarray(omega, dtype=float)
         basis = RaoBasis.build(model, speeds_m_s=speeds, omega=grid, heading_step_deg=HEADING_STEP_DEG)
         if use_disk:
             try:

@@ -39,3 +39,16 @@ def run_followed_and_ignored(path: str | Path, *, duration_s: float, seed: int,
                                advisor=Advisor.for_scenario(s, basis), progress=False)
         out[follows] = (summary, one)
     return out
+
+
+def parametric_roll_runs(path: str | Path, *, duration_s: float, seed: int,
+                         linear_max_deg: float) -> tuple[Any, float, float]:
+    """(followed summary, its max roll, the ignored run's max roll) (deg) of a parametric-roll scenario,
+    after the checks both parametric-roll tests share: the advice was followed in one run only, and
+    ignored, the roll grew past ten times the linear roll's maximum ``linear_max_deg``."""
+    out = run_followed_and_ignored(path, duration_s=duration_s, seed=seed, sink=MaxRoll)
+    followed, f_max = out[True][0], out[True][1].max_deg
+    ignored, i_max = out[False][0], out[False][1].max_deg
+    assert followed.advice_followed >= 1 and ignored.advice_followed == 0
+    assert i_max > 10.0 * linear_max_deg                      # parametric roll, far above the linear roll
+    return followed, f_max, i_max

@@ -13,7 +13,7 @@ from __future__ import annotations
 import pytest
 
 from tests.conftest import REPO
-from tests.support.runtime.followed_ignored import MaxRoll, run_followed_and_ignored
+from tests.support.runtime.followed_ignored import parametric_roll_runs
 
 DURATION_S = 600.0
 LINEAR_MAX_DEG = 1.0
@@ -22,11 +22,7 @@ LINEAR_MAX_DEG = 1.0
 
 @pytest.mark.parametrize("seed", [1, 2])
 def test_parametric_roll_grows_when_the_advice_is_ignored_and_not_when_it_is_followed(seed):
-    out = run_followed_and_ignored(REPO / "scenarios" / "fv2_following_parametric.toml", duration_s=DURATION_S,
-                                   seed=seed, sink=MaxRoll)
-    followed, f_max = out[True][0], out[True][1].max_deg
-    ignored, i_max = out[False][0], out[False][1].max_deg
-    assert followed.advice_followed >= 1 and ignored.advice_followed == 0
-    assert i_max > 10.0 * LINEAR_MAX_DEG                      # parametric roll, far above the linear roll
+    followed, f_max, i_max = parametric_roll_runs(REPO / "scenarios" / "fv2_following_parametric.toml", duration_s=DURATION_S,
+                                                  seed=seed, linear_max_deg=LINEAR_MAX_DEG)
     assert followed.capsize_time_s is None and f_max < 0.5 * i_max
     assert followed.events.get("large_roll", 0) == 0
