@@ -122,7 +122,7 @@ _TAYLOR_TERMS = 10            # |w - w0| <= 0.025 |w0| in a cell: remainder belo
 _TABLE: tuple[float, float, int, ComplexArray, ComplexArray] | None = None
 
 
-def _taylor_table() -> tuple[float, float, int, ComplexArray, ComplexArray]:
+def taylor_table() -> tuple[float, float, int, ComplexArray, ComplexArray]:
     """Log-polar grid of centres w0 over 6 <= |w| <= 40, pi/2 <= arg w <= pi, with the Taylor
     coefficients f^(n)(w0) / n! of f = e^w E1(w); from f' = f - 1/w,
     f^(n) = f^(n-1) - (-1)^(n-1) (n-1)! / w^n. Built once, from :func:`exp_e1` (2475 centres)."""
@@ -275,7 +275,7 @@ class ExpE1Rays:
         if any_large:
             big = np.flatnonzero(large)
             ew[big] = np.exp(w[big])
-        d_r, d_t, n_t, w0, coef = _taylor_table()
+        d_r, d_t, n_t, w0, coef = taylor_table()
         ir = ((lr[mid] - math.log(_SERIES_RADIUS)) * (1.0 / d_r)).astype(np.int64)
         np.minimum(np.maximum(ir, 0, out=ir), w0.size // n_t - 1, out=ir)
         it = ((lnz.imag[cols[mid]] - 0.5 * math.pi) * (1.0 / d_t)).astype(np.int64)

@@ -20,8 +20,13 @@ from typing import Sequence
 
 import numpy as np
 
-from sim.sections.exponential_integral import ExpE1Rays
+from sim.sections.exponential_integral import ExpE1Rays, taylor_table
 from sim.sections.result import ComplexArray, FloatArray
+
+try:  # the compiled kernel (setup.py; optional): the same integrals as wave_integrals_numpy
+    from sim.sections import _wave_kernel
+except ImportError:  # pragma: no cover - a build without a C compiler
+    _wave_kernel = None
 
 
 def _log_integrals(
@@ -81,6 +86,58 @@ def _rays(nu: FloatArray) -> ExpE1Rays:
 
 
 def wave_integrals(
+    p: ComplexArray, chains: Sequence[ComplexArray], nu: FloatArray, normal: ComplexArray | None = None
+) -> tuple[ComplexArray, ComplexArray | None]:
+    """Panel integrals of the wave part W (see :func:`wave_integrals_numpy`, same arguments and results).
+
+    By the compiled kernel (sim/sections/_wave_kernel.c, the same formulas evaluated pair by pair,
+    about 4 times faster on FV2's stations) where it was built, else by the numpy path; the two agree
+    within 1e-12 of the largest integral (tests/sim/sections/test_wave_kernel.py).
+    """
+    if _wave_kernel is None:  # pragma: no cover - a build without a C compiler
+        return wave_integrals_numpy(p, chains, nu, normal)
+    return wave_integrals_compiled(p, chains, nu, normal)
+
+
+_KERNEL_TABLE: tuple[float, float, int, ComplexArray, ComplexArray] | None = None
+
+
+def _kernel_table() -> tuple[float, float, int, ComplexArray, ComplexArray]:
+    """The Taylor table of :func:`sim.sections.exponential_integral.taylor_table` with the coefficients
+    of each centre contiguous (centre, power), as the kernel reads them."""
+    global _KERNEL_TABLE
+    if _KERNEL_TABLE is None:
+        d_r, d_t, n_t, w0, coef = taylor_table()
+        _KERNEL_TABLE = (d_r, d_t, n_t, np.ascontiguousarray(w0), np.ascontiguousarray(coef.T))
+    return _KERNEL_TABLE
+
+
+def wave_integrals_compiled(
+    p: ComplexArray, chains: Sequence[ComplexArray], nu: FloatArray, normal: ComplexArray | None = None
+) -> tuple[ComplexArray, ComplexArray | None]:
+    """:func:`wave_integrals` by the compiled kernel; ImportError if it was not built."""
+    if _wave_kernel is None:
+        raise ImportError("sim.sections._wave_kernel was not built (pip install needs a C compiler)")
+    nu = np.ascontiguousarray(nu, dtype=float).ravel()
+    field = np.ascontiguousarray(p, dtype=complex).ravel()
+    nodes = np.ascontiguousarray(np.concatenate(chains), dtype=complex)
+    valid = np.ones(nodes.size, dtype=np.uint8)
+    valid[np.cumsum([c.size for c in chains]) - 1] = 0
+    grad = np.zeros(0, dtype=complex) if normal is None else np.ascontiguousarray(normal, dtype=complex).ravel()
+    order = None if np.all(np.diff(nu) >= 0.0) else np.argsort(nu, kind="stable")   # the kernel sweeps nu upwards
+    w_out = np.empty((nu.size, field.size, nodes.size), dtype=complex)
+    d_out = np.empty((nu.size, grad.size, nodes.size), dtype=complex)
+    d_r, d_t, n_t, w0, coef = _kernel_table()
+    _wave_kernel.wave_integrals(field, nodes, valid, nu if order is None else np.ascontiguousarray(nu[order]),
+                                grad, w_out, d_out, w0, coef, d_r, d_t, n_t)
+    if order is not None:
+        inverse = np.empty_like(order)
+        inverse[order] = np.arange(order.size)
+        w_out, d_out = w_out[inverse], d_out[inverse]
+    return w_out, (None if normal is None else d_out)
+
+
+def wave_integrals_numpy(
     p: ComplexArray, chains: Sequence[ComplexArray], nu: FloatArray, normal: ComplexArray | None = None
 ) -> tuple[ComplexArray, ComplexArray | None]:
     """Panel integrals of the wave part W = -2 Re[e^{nu Z} E1(nu Z)] + 2 pi i e^{nu conj(Z)}.
