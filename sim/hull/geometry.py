@@ -104,10 +104,11 @@ def _clip_polygon_below(py: FloatArray, pz: FloatArray, level: float) -> tuple[F
     """Sutherland-Hodgman clip of a closed polygon (vertices py, pz) to the half-plane z <= level."""
     out_y: list[float] = []
     out_z: list[float] = []
-    n = py.size
+    ys, zs = np.asarray(py, dtype=float).tolist(), np.asarray(pz, dtype=float).tolist()   # Python floats: the same doubles, faster to loop
+    n = len(ys)
     for i in range(n):
-        y0, z0 = py[i - 1], pz[i - 1]
-        y1, z1 = py[i], pz[i]
+        y0, z0 = ys[i - 1], zs[i - 1]
+        y1, z1 = ys[i], zs[i]
         in0 = z0 <= level
         in1 = z1 <= level
         if in1:

@@ -16,6 +16,7 @@ Wehausen, J. V. and Laitone, E. V. (1960). Surface waves. Handbuch der Physik 9,
 
 from __future__ import annotations
 
+import threading
 from typing import Sequence
 
 import numpy as np
@@ -70,18 +71,21 @@ _BLOCK_ELEMENTS: int = 24_000
 
 _LAST_RAYS: list[ExpE1Rays] = []
 _RAYS_KEPT: int = 8
+_RAYS_LOCK = threading.Lock()
 
 
 def _rays(nu: FloatArray) -> ExpE1Rays:
     """The evaluator of A = -2 f - 2 pi i e and e for these frequencies; the last few are kept, since
     the stations of a hull are solved on the same grid (in one or two groups: without and with the lid)."""
-    for k, rays in enumerate(_LAST_RAYS):
-        if rays.nu.shape == nu.shape and np.array_equal(rays.nu, nu):
-            _LAST_RAYS.insert(0, _LAST_RAYS.pop(k))
-            return rays
+    with _RAYS_LOCK:     # the sections of a hull may be solved in threads
+        for k, rays in enumerate(_LAST_RAYS):
+            if rays.nu.shape == nu.shape and np.array_equal(rays.nu, nu):
+                _LAST_RAYS.insert(0, _LAST_RAYS.pop(k))
+                return rays
     rays = ExpE1Rays(nu, -2.0, -2j * np.pi)
-    _LAST_RAYS.insert(0, rays)
-    del _LAST_RAYS[_RAYS_KEPT:]
+    with _RAYS_LOCK:
+        _LAST_RAYS.insert(0, rays)
+        del _LAST_RAYS[_RAYS_KEPT:]
     return rays
 
 

@@ -46,7 +46,7 @@ def wigley_vessel():
     text = (ROOT / "scenarios" / "vessels" / "wigley.toml").read_text()
     for old, new in (("lpp_m = 3.0", "lpp_m = 100.0"), ("beam_m = 0.3", "beam_m = 10.0"),
                      ("draught_m = 0.1875", "draught_m = 6.25"), ("depth_m = 0.30", "depth_m = 10.0"),
-                     ("kg_m = 0.17", "kg_m = 5.67"), ("x_m = 1.5", "x_m = 50.0"), ("z_m = 0.1", "z_m = 3.3"),
+                     ("kg_m = 0.10", "kg_m = 3.33"), ("x_m = 1.5", "x_m = 50.0"), ("z_m = 0.1", "z_m = 3.3"),
                      ("water_density_t_m3 = 1.000", "water_density_t_m3 = 1.025")):
         if old not in text:
             raise RuntimeError(f"wigley.toml changed: {old!r} not found")

@@ -51,3 +51,21 @@ def test_no_nan_and_zero_end_sections(fv2_db):
     assert np.all(np.isfinite(db.added_mass)) and np.all(np.isfinite(db.potentials))
     # the parametric hull ends in stations of no area: no panels, zero coefficients
     assert db.panel_length[-1].sum() == 0.0 and np.all(db.added_mass[-1] == 0.0)
+
+
+@pytest.mark.parametrize("method", ["closefit", "lewis"])
+def test_threads_give_the_same_database(method: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The distinct sections solved in 3 threads and in one: the same arrays bit for bit, the same
+    warnings in station order; with the numpy panel integrals (their shared cache) as well."""
+    from sim.sections import panel_integrals
+
+    hull = load_vessel(VESSELS / "fv1.toml").hull
+    one = build_section_database(hull, 0.1, 4.0, method=method, n_grid=12, threads=1)
+    many = build_section_database(hull, 0.1, 4.0, method=method, n_grid=12, threads=3)
+    for name in ("omega_grid", "added_mass", "panel_y", "panel_z", "potentials"):
+        assert np.array_equal(getattr(one, name), getattr(many, name)), name
+    assert one.warnings == many.warnings
+    if method == "closefit":
+        monkeypatch.setattr(panel_integrals, "_wave_kernel", None)
+        slow = build_section_database(hull, 0.1, 4.0, n_grid=12, threads=3)
+        assert np.abs(slow.added_mass - one.added_mass).max() <= 1e-10 * np.abs(one.added_mass).max()
