@@ -28,6 +28,7 @@ follows from the RMS roll velocity (see :func:`sim.strip.roll_linearisation`).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,6 +38,7 @@ from sim.constants import NU_SEA_M2_S
 from sim.hull.hydrostatics import section_table
 from sim.roll_damping import RollDampingHull, simplified_ikeda_validity
 from sim.strip.section_database import SectionDatabase, build_section_database, encounter_frequency_range
+import sim.strip.section_database as section_database
 from sim.strip.excitation import diffraction_forces, diffraction_products, excitation_kernels
 from sim.strip.stf import (FORM_FACTOR, SURGE_ADDED_MASS_FRACTION, NodeIntegrals, StripGeometry, complex_added_mass,
                            mass_matrix, node_integrals, restoring_matrix, strip_geometry)
@@ -241,10 +243,11 @@ class StripModel(StripRollDamping):
         order = np.argsort(inv, kind="stable")
         starts = np.searchsorted(inv[order], np.arange(0, pairs.shape[0] + PAIR_CHUNK, PAIR_CHUNK))
         integrals = self.integrals
-        for k, p0 in enumerate(range(0, pairs.shape[0], PAIR_CHUNK)):
+
+        def chunk(k: int, p0: int) -> None:
             cells = order[starts[k]:starts[k + 1]]
             if cells.size == 0:
-                continue
+                return
             kern = excitation_kernels(self.geometry, self.database, pairs[p0:p0 + PAIR_CHUNK, 0],
                                       pairs[p0:p0 + PAIR_CHUNK, 1], rho_kg_m3=self.rho, g=self.g)
             products = diffraction_products(integrals, kern)
@@ -262,6 +265,16 @@ class StripModel(StripRollDamping):
                 out[cells], resp[cells] = sol[..., 0], sol[..., 1]
             else:
                 out[cells] = np.linalg.solve(z, rhs)[..., 0]
+
+        # the chunks write disjoint cells: side by side in threads (numpy and LAPACK release the GIL)
+        jobs = list(enumerate(range(0, pairs.shape[0], PAIR_CHUNK)))
+        n_threads = min(section_database.SECTION_THREADS, len(jobs))
+        if n_threads > 1:
+            with ThreadPoolExecutor(n_threads) as pool:
+                list(pool.map(lambda job: chunk(*job), jobs))
+        else:
+            for job in jobs:
+                chunk(*job)
         if not np.all(np.isfinite(out)):
             raise FloatingPointError("non-finite RAO: the equations of motion are singular for some cell")
         return (out, resp) if with_roll_response else out

@@ -35,8 +35,10 @@ ComplexArray = NDArray[np.complex128]
 
 SECTION_METHODS = ("closefit", "lewis")
 SECTION_THREADS: int = min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1))
-"""Threads that solve the distinct sections of a hull side by side (the compiled panel integrals and
-LAPACK run without the GIL: 1.45 times faster on two cores for FV2, the same results bit for bit)."""
+"""Threads that solve the distinct sections of a hull side by side, and the chunks of an RAO table's
+(omega, heading) pairs (sim.strip.rao): the compiled panel integrals, LAPACK and numpy's loops run
+without the GIL, so FV2's database is 1.4 times faster in wall time on two cores and its table 1.6
+times, the same results bit for bit (tests/sim/strip/test_strip_database.py)."""
 DEFAULT_GRID_POINTS: int = 40
 """Resolution of the omega_e grid: the spacing in ln omega_e of 40 points over the range, kept above
 the low-frequency crossover; cubic interpolation is within about 1 % of the peak of each coefficient

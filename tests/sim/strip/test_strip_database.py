@@ -69,3 +69,22 @@ def test_threads_give_the_same_database(method: str, monkeypatch: pytest.MonkeyP
         monkeypatch.setattr(panel_integrals, "_wave_kernel", None)
         slow = build_section_database(hull, 0.1, 4.0, n_grid=12, threads=3)
         assert np.abs(slow.added_mass - one.added_mass).max() <= 1e-10 * np.abs(one.added_mass).max()
+
+
+def test_threads_give_the_same_rao_table(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The table's chunks of (omega, heading) pairs solved in 2 threads and in one: the same RAOs bit
+    for bit (the chunks write disjoint cells)."""
+    from sim.constants import KNOT_M_S
+    from sim.strip import section_database
+    from sim.strip.rao import PAIR_CHUNK, StripModel
+
+    vessel = load_vessel(VESSELS / "fv1.toml")
+    w, b = np.linspace(0.3, 2.0, 45), np.radians(np.arange(0.0, 181.0, 15.0))
+    u = np.array([0.0, 6.0]) * KNOT_M_S
+    assert w.size * b.size > 2 * PAIR_CHUNK    # three chunks at least
+    model = StripModel.for_table(vessel, w, b, u)
+    monkeypatch.setattr(section_database, "SECTION_THREADS", 1)
+    one = model.rao_table(w, b, u)
+    monkeypatch.setattr(section_database, "SECTION_THREADS", 2)
+    two = model.rao_table(w, b, u)
+    assert np.array_equal(one.rao, two.rao) and np.all(np.isfinite(two.rao))
