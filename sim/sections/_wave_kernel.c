@@ -242,6 +242,21 @@ typedef struct {
     double dcr, dci, dkr, dki;
 } split_panel;
 
+/* One row of panel integrals: out[q] = -2 Re(Delta a c) + 2 pi i conj(Delta e c) (interleaved re, im)
+ * with Delta the change from node q to q + 1, c = (cr, ci) per panel (zero for no panel). */
+static inline void panel_row(double *restrict out, const double *restrict ar, const double *restrict ai,
+                             const double *restrict er, const double *restrict ei, const double *restrict cr,
+                             const double *restrict ci, Py_ssize_t nn)
+{
+    for (Py_ssize_t q = 0; q < nn - 1; ++q) {
+        double der = er[q + 1] - er[q], dei = ei[q + 1] - ei[q];
+        double dar = ar[q + 1] - ar[q], dai = ai[q + 1] - ai[q];
+        out[2 * q] = -2.0 * (dar * cr[q] - dai * ci[q]) + TWO_PI * (der * ci[q] + dei * cr[q]);
+        out[2 * q + 1] = TWO_PI * (der * cr[q] - dei * ci[q]);
+    }
+    out[2 * (nn - 1)] = out[2 * (nn - 1) + 1] = 0.0;
+}
+
 /* One field point's rows of nu int W dl and int dW/dn dl (interleaved re, im; row i at
  * w + i * w_stride, d + i * d_stride; d NULL for no normal) from the values at the nodes and
  * crossings, laid out [component][frequency][point] with planes of n_nu nn. */
@@ -256,24 +271,9 @@ MULTIVERSION static void assemble(Py_ssize_t n_nu, Py_ssize_t nn, const double *
         const double *restrict fr = node_vals + i * nn, *restrict fi = fr + plane, *restrict er = fi + plane;
         const double *restrict ei = er + plane, *restrict gr = ei + plane, *restrict gi = gr + plane;
         double *restrict wr = w + i * w_stride;
-        /* nu int W dl: re = -2 Re(dg c2) + 2 pi Im(de c2), im = 2 pi Re(de c2) */
-        for (Py_ssize_t q = 0; q < nn - 1; ++q) {
-            double der = er[q + 1] - er[q], dei = ei[q + 1] - ei[q];
-            double dgr = gr[q + 1] - gr[q], dgi = gi[q + 1] - gi[q];
-            wr[2 * q] = -2.0 * (dgr * c2r[q] - dgi * c2i[q]) + TWO_PI * (der * c2i[q] + dei * c2r[q]);
-            wr[2 * q + 1] = TWO_PI * (der * c2r[q] - dei * c2i[q]);
-        }
-        wr[2 * (nn - 1)] = wr[2 * (nn - 1) + 1] = 0.0;
-        if (d) {
-            double *restrict dr = d + i * d_stride;
-            for (Py_ssize_t q = 0; q < nn - 1; ++q) {
-                double der = er[q + 1] - er[q], dei = ei[q + 1] - ei[q];
-                double dfr = fr[q + 1] - fr[q], dfi = fi[q + 1] - fi[q];
-                dr[2 * q] = -2.0 * (dfr * k2r[q] - dfi * k2i[q]) + TWO_PI * (der * k2i[q] + dei * k2r[q]);
-                dr[2 * q + 1] = TWO_PI * (der * k2r[q] - dei * k2i[q]);
-            }
-            dr[2 * (nn - 1)] = dr[2 * (nn - 1) + 1] = 0.0;
-        }
+        panel_row(wr, gr, gi, er, ei, c2r, c2i, nn);           /* nu int W dl: with g and c */
+        if (d)
+            panel_row(d + i * d_stride, fr, fi, er, ei, k2r, k2i, nn);   /* int dW/dn dl: with f and kappa */
         const double *sfr = star_vals + i * nn, *sfi = sfr + plane, *ser = sfi + plane, *sei = ser + plane;
         const double *sgr = sei + plane, *sgi = sgr + plane;
         for (Py_ssize_t s = 0; s < n_split; ++s) {
