@@ -18,13 +18,13 @@
  * |w| = 6, the Taylor series about the nearest centre of a log-polar table (built in Python from
  * exp_e1, passed in) from 6 to 40, the asymptotic expansion 5.1.51 above 40.
  *
- * One function, wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t),
+ * One function, wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t, n_terms),
  * on C-contiguous buffers (complex128 unless said): p (nf,) field points y + i z; nodes (nn,);
  * valid (nn,) uint8, 0 at the last node of each chain (no panel); nu (n_nu,) float64;
  * normal (n_grad,) unit normals n_y + i n_z of the first n_grad field points; w_out
  * (n_nu, nf, nn) and d_out (n_nu, n_grad, nn) written; w0 (n_c,) table centres, coef (n_c, terms)
  * Taylor coefficients f^(n)(w0) / n!; d_r, d_t the table's cells in ln|w| and arg w; n_t its
- * number of angles.
+ * number of angles, n_terms of powers.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -33,6 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define SOURCE_VERSION 1   /* raised with every change of this file: sim.sections.panel_integrals checks it */
 #define SERIES_RADIUS 6.0
 #define ASYMPTOTIC_RADIUS 40.0
 #define ASYMPTOTIC_TERMS 21
@@ -41,7 +42,8 @@
 #define EULER_GAMMA 0.57721566490153286061
 #define TWO_PI 6.28318530717958647693
 
-typedef double v2d __attribute__((vector_size(16)));    /* (re, im), gcc and clang */
+typedef double v2d __attribute__((vector_size(16), aligned(8)));   /* (re, im), gcc and clang; loads need
+                                                                  * only a double's alignment (numpy's) */
 typedef double v4d __attribute__((vector_size(32), aligned(8)));   /* two of them */
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
@@ -105,12 +107,10 @@ static inline v2d cmul(v2d a, v2d b) { return (v2d){a[0] * b[0] - a[1] * b[1], a
 /* f about the nearest centre of the log-polar table: 10-term Taylor series in w - w0. */
 static inline v2d taylor_f(double wr, double wi, double log_r, double th, const taylor_table *tab)
 {
-    int ir = (int)((log_r - tab->log_r0) / tab->d_r);
-    int it = (int)((th - 0.5 * M_PI) / tab->d_t);
-    if (ir < 0) ir = 0;
-    if (ir > tab->n_r - 1) ir = tab->n_r - 1;
-    if (it < 0) it = 0;
-    if (it > tab->n_t - 1) it = tab->n_t - 1;
+    double fr = (log_r - tab->log_r0) / tab->d_r, ft = (th - 0.5 * M_PI) / tab->d_t;
+    /* clamped as doubles, then cast (a cast of a value out of the int range is undefined) */
+    int ir = fr > 0.0 ? (fr < tab->n_r - 1 ? (int)fr : tab->n_r - 1) : 0;
+    int it = ft > 0.0 ? (ft < tab->n_t - 1 ? (int)ft : tab->n_t - 1) : 0;
     Py_ssize_t idx = (Py_ssize_t)ir * tab->n_t + it;
     v2d d = {wr - creal(tab->w0[idx]), wi - cimag(tab->w0[idx])};
     const v2d *cc = (const v2d *)(tab->coef + idx * tab->terms);
@@ -135,7 +135,8 @@ MULTIVERSION static void point_values(double x, double y, const rays *rs, const 
     double az = hypot(x, y);
     if (az == 0.0) {
         for (Py_ssize_t i = 0; i < n_nu; ++i) {
-            v.fr[i * st] = v.fi[i * st] = 0.0;   /* never used: taken as 0, as the numpy path does */
+            v.fr[i * st] = v.fi[i * st] = 0.0;   /* taken as 0, as the numpy path does (it enters only the
+                                                  * normal derivative at a field point on z = 0: none in closefit) */
             v.er[i * st] = 1.0;
             v.ei[i * st] = 0.0;
             v.gr[i * st] = -EULER_GAMMA - rs->log_nu[i];
@@ -299,8 +300,9 @@ static PyObject *wave_integrals(PyObject *self, PyObject *args)
     double d_r, d_t;
     int n_t;
     (void)self;
-    if (!PyArg_ParseTuple(args, "y*y*y*y*y*w*w*y*y*ddi", &bp, &bn, &bv, &bnu, &bnorm, &bw, &bd, &bw0, &bc,
-                          &d_r, &d_t, &n_t))
+    int n_terms;
+    if (!PyArg_ParseTuple(args, "y*y*y*y*y*w*w*y*y*ddii", &bp, &bn, &bv, &bnu, &bnorm, &bw, &bd, &bw0, &bc,
+                          &d_r, &d_t, &n_t, &n_terms))
         return NULL;
     const double complex *p = bp.buf, *nodes = bn.buf, *normal = bnorm.buf;
     const unsigned char *valid = bv.buf;
@@ -314,7 +316,7 @@ static PyObject *wave_integrals(PyObject *self, PyObject *args)
     tab.w0 = bw0.buf;
     tab.coef = bc.buf;
     tab.n_c = bw0.len / (Py_ssize_t)sizeof(double complex);
-    tab.terms = (int)(bc.len / (Py_ssize_t)sizeof(double complex) / (tab.n_c > 0 ? tab.n_c : 1));
+    tab.terms = n_terms;
     tab.n_t = n_t;
     tab.n_r = n_t > 0 ? (int)(tab.n_c / n_t) : 0;
     tab.d_r = d_r;
@@ -327,9 +329,11 @@ static PyObject *wave_integrals(PyObject *self, PyObject *args)
             sorted = 0;
     if (bv.len != nn || n_grad > nf || bw.len != (Py_ssize_t)sizeof(double complex) * n_nu * nf * nn
         || bd.len != (Py_ssize_t)sizeof(double complex) * n_nu * n_grad * nn || tab.n_r < 1 || tab.terms < 2
+        || bc.len != (Py_ssize_t)sizeof(double complex) * tab.n_c * tab.terms
+        || !(d_r > 0.0 && d_r < HUGE_VAL) || !(d_t > 0.0 && d_t < HUGE_VAL)
         || (Py_ssize_t)tab.n_r * n_t != tab.n_c || !sorted || n_nu < 1) {
         PyErr_SetString(PyExc_ValueError,
-                        "wave_integrals: inconsistent buffer sizes, or nu not positive and ascending");
+                        "wave_integrals: inconsistent buffer sizes or table, or nu not positive and ascending");
         goto done;
     }
     /* memory: the rays' coefficients; the values at the nodes and at the crossings; the panels */
@@ -433,7 +437,7 @@ done:
 
 static PyMethodDef methods[] = {
     {"wave_integrals", wave_integrals, METH_VARARGS,
-     "wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t): the panel integrals "
+     "wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t, n_terms): the panel integrals "
      "of the deep-water pulsating source's wave term, written into w_out and d_out (see the C source)."},
     {NULL, NULL, 0, NULL},
 };
@@ -454,5 +458,10 @@ PyMODINIT_FUNC PyInit__wave_kernel(void)
             fact *= k;
         asym_coef[k] = (k % 2 ? -1.0 : 1.0) * fact;
     }
-    return PyModule_Create(&module);
+    PyObject *m = PyModule_Create(&module);
+    if (m && PyModule_AddIntConstant(m, "SOURCE_VERSION", SOURCE_VERSION) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
 }

@@ -24,10 +24,16 @@ import numpy as np
 from sim.sections.exponential_integral import ExpE1Rays, taylor_table
 from sim.sections.result import ComplexArray, FloatArray
 
+KERNEL_SOURCE_VERSION: int = 1
+"""The version of sim/sections/_wave_kernel.c this module calls (its SOURCE_VERSION): a build older
+than the source is not used (and tests/sim/sections/test_wave_kernel.py fails to say so)."""
+
 try:  # the compiled kernel (setup.py; optional): the same integrals as wave_integrals_numpy
     from sim.sections import _wave_kernel
 except ImportError:  # pragma: no cover - a build without a C compiler
     _wave_kernel = None
+if _wave_kernel is not None and getattr(_wave_kernel, "SOURCE_VERSION", None) != KERNEL_SOURCE_VERSION:
+    _wave_kernel = None  # pragma: no cover - a stale build: pip install -e . rebuilds it
 
 
 def _log_integrals(
@@ -78,15 +84,26 @@ def _rays(nu: FloatArray) -> ExpE1Rays:
     """The evaluator of A = -2 f - 2 pi i e and e for these frequencies; the last few are kept, since
     the stations of a hull are solved on the same grid (in one or two groups: without and with the lid)."""
     with _RAYS_LOCK:     # the sections of a hull may be solved in threads
-        for k, rays in enumerate(_LAST_RAYS):
-            if rays.nu.shape == nu.shape and np.array_equal(rays.nu, nu):
-                _LAST_RAYS.insert(0, _LAST_RAYS.pop(k))
-                return rays
+        found = _cached_rays(nu)
+    if found is not None:
+        return found
     rays = ExpE1Rays(nu, -2.0, -2j * np.pi)
     with _RAYS_LOCK:
+        found = _cached_rays(nu)      # another thread may have built it meanwhile
+        if found is not None:
+            return found
         _LAST_RAYS.insert(0, rays)
         del _LAST_RAYS[_RAYS_KEPT:]
     return rays
+
+
+def _cached_rays(nu: FloatArray) -> ExpE1Rays | None:
+    """The kept evaluator for these frequencies, moved to the front; None if there is none (hold the lock)."""
+    for k, rays in enumerate(_LAST_RAYS):
+        if rays.nu.shape == nu.shape and np.array_equal(rays.nu, nu):
+            _LAST_RAYS.insert(0, _LAST_RAYS.pop(k))
+            return rays
+    return None
 
 
 def wave_integrals(
@@ -95,8 +112,11 @@ def wave_integrals(
     """Panel integrals of the wave part W (see :func:`wave_integrals_numpy`, same arguments and results).
 
     By the compiled kernel (sim/sections/_wave_kernel.c, the same formulas evaluated pair by pair,
-    about 4 times faster on FV2's stations) where it was built, else by the numpy path; the two agree
-    within 1e-12 of the largest integral (tests/sim/sections/test_wave_kernel.py).
+    2.7 times faster on FV2's stations) where it was built, else by the numpy path. The two agree
+    within 1e-12 of the largest integral on the close-fit solver's panels (tests/sim/sections/
+    test_wave_kernel.py); next to a panel a thousand times shorter than its neighbours both lose
+    digits to the cancellation in the differences of f near |nu Z| = 6 (up to 3e-10 for numpy and
+    1.5e-9 for the kernel against mpmath, a reviewer found), which no section of the solver has.
     """
     if _wave_kernel is None:  # pragma: no cover - a build without a C compiler
         return wave_integrals_numpy(p, chains, nu, normal)
@@ -133,7 +153,7 @@ def wave_integrals_compiled(
     d_out = np.empty((nu.size, grad.size, nodes.size), dtype=complex)
     d_r, d_t, n_t, w0, coef = _kernel_table()
     _wave_kernel.wave_integrals(field, nodes, valid, nu if order is None else np.ascontiguousarray(nu[order]),
-                                grad, w_out, d_out, w0, coef, d_r, d_t, n_t)
+                                grad, w_out, d_out, w0, coef, d_r, d_t, n_t, coef.shape[1])
     if order is not None:
         inverse = np.empty_like(order)
         inverse[order] = np.arange(order.size)

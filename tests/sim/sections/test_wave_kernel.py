@@ -21,7 +21,9 @@ def test_the_kernel_is_built() -> None:
     """pip install builds it (setup.py); without a C compiler the install goes on with the numpy path,
     which this test reports: the solver is then about 3 times slower, not wrong."""
     assert panel_integrals._wave_kernel is not None, (
-        "sim.sections._wave_kernel was not built: pip install -e . needs a C compiler (gcc or clang)")
+        "sim.sections._wave_kernel was not built, or was built from an older source: pip install -e . "
+        "(with a C compiler, gcc or clang) builds it")
+    assert panel_integrals._wave_kernel.SOURCE_VERSION == panel_integrals.KERNEL_SOURCE_VERSION
 
 
 def _section_with_lid(kind: str, n_panels: int) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
@@ -77,19 +79,33 @@ def test_close_fit_coefficients_are_the_same_either_way(monkeypatch: pytest.Monk
 
 
 def test_kernel_refuses_inconsistent_buffers() -> None:
-    """A buffer of the wrong size, or frequencies not ascending, is a ValueError, not a write out of bounds."""
+    """A buffer of the wrong size, frequencies not ascending, a table of another layout or cell are a
+    ValueError, not a write out of bounds; a table only 8-byte aligned (numpy's guarantee for
+    complex128) is read as well as one 16-byte aligned (a reviewer's crash of an aligned vector load)."""
     kernel = panel_integrals._wave_kernel
     assert kernel is not None
     d_r, d_t, n_t, w0, coef = panel_integrals._kernel_table()
+    terms = coef.shape[1]
     p = np.array([1.0 - 1.0j])
     nodes = np.array([0.0 - 2.0j, 1.0 - 2.0j, 2.0 - 1.0j])
     valid = np.array([1, 1, 0], dtype=np.uint8)
     normal = np.array([0.0 - 1.0j])
-    nu = np.array([0.1, 0.5])
-    w_out = np.empty((2, 1, 3), dtype=complex)
-    d_out = np.empty((2, 1, 3), dtype=complex)
-    kernel.wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t)
+    nu = np.array([0.1, 0.5, 4.0, 30.0])            # |nu Z| from 0.2 to 90: series, table, asymptotic
+    w_out = np.empty((4, 1, 3), dtype=complex)
+    d_out = np.empty((4, 1, 3), dtype=complex)
+    kernel.wave_integrals(p, nodes, valid, nu, normal, w_out, d_out, w0, coef, d_r, d_t, n_t, terms)
+    raw = np.empty(coef.nbytes + 16, dtype=np.uint8)
+    offset = (8 - raw.ctypes.data % 16) % 16       # the table's address 8 past a multiple of 16
+    odd = np.frombuffer(raw.data, dtype=complex, count=coef.size, offset=offset).reshape(coef.shape)
+    odd[...] = coef
+    assert odd.ctypes.data % 16 == 8 and odd.flags.aligned
+    w2, d2 = np.empty_like(w_out), np.empty_like(d_out)
+    kernel.wave_integrals(p, nodes, valid, nu, normal, w2, d2, w0, odd, d_r, d_t, n_t, terms)
+    assert np.array_equal(w2, w_out) and np.array_equal(d2, d_out)
+    bad = [(w_out[:1], d_out, coef, d_r, terms), (w_out, d_out, coef, d_r, terms + 1),
+           (w_out, d_out, coef, 0.0, terms), (w_out, d_out, coef, float("nan"), terms)]
+    for wo, do, cf, dr, nt in bad:
+        with pytest.raises(ValueError):
+            kernel.wave_integrals(p, nodes, valid, nu, normal, wo, do, w0, cf, dr, d_t, n_t, nt)
     with pytest.raises(ValueError):
-        kernel.wave_integrals(p, nodes, valid, nu, normal, w_out[:1], d_out, w0, coef, d_r, d_t, n_t)
-    with pytest.raises(ValueError):
-        kernel.wave_integrals(p, nodes, valid, nu[::-1].copy(), normal, w_out, d_out, w0, coef, d_r, d_t, n_t)
+        kernel.wave_integrals(p, nodes, valid, nu[::-1].copy(), normal, w_out, d_out, w0, coef, d_r, d_t, n_t, terms)
