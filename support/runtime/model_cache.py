@@ -45,12 +45,12 @@ def cache_dir() -> Path:
 
 
 def hash_sources(h: Any, sources: tuple[str, ...]) -> Any:
-    """Feed ``h`` the names and bytes of the package's source files under ``sources`` (paths from
-    the repository root, folders or files): a cache keyed on it misses when that code changes."""
+    """Feed ``h`` the names and bytes of the package's source files (Python and C) under ``sources``
+    (paths from the repository root, folders or files): a cache keyed on it misses when that code changes."""
     root = Path(__file__).resolve().parents[2]
     for rel in sources:
         p = root / rel
-        for f in (sorted(p.rglob("*.py")) if p.is_dir() else [p]):
+        for f in (sorted([*p.rglob("*.py"), *p.rglob("*.c")]) if p.is_dir() else [p]):   # the compiled kernel's source too
             h.update(f.name.encode())
             h.update(f.read_bytes())
     return h
