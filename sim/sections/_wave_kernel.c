@@ -33,7 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SOURCE_VERSION 1   /* raised with every change of this file: sim.sections.panel_integrals checks it */
+#define SOURCE_VERSION 2   /* raised with every change of this file: sim.sections.panel_integrals checks it */
 #define SERIES_RADIUS 6.0
 #define ASYMPTOTIC_RADIUS 40.0
 #define ASYMPTOTIC_TERMS 21
@@ -239,7 +239,7 @@ typedef struct {
 } panel_geometry;
 
 typedef struct {
-    Py_ssize_t q, star;
+    Py_ssize_t q;                          /* the panel; its crossing's values are the split's own index */
     double dcr, dci, dkr, dki;
 } split_panel;
 
@@ -279,7 +279,7 @@ MULTIVERSION static void assemble(Py_ssize_t n_nu, Py_ssize_t nn, const double *
         const double *sgr = sei + plane, *sgi = sgr + plane;
         for (Py_ssize_t s = 0; s < n_split; ++s) {
             const split_panel *g = sp + s;
-            Py_ssize_t q = g->q, j = g->star;
+            Py_ssize_t q = g->q, j = s;
             double xer = ser[j] - er[q], xei = sei[j] - ei[q];
             double xgr = sgr[j] - gr[q], xgi = sgi[j] - gi[q];
             wr[2 * q] += -2.0 * (xgr * g->dcr - xgi * g->dci) + TWO_PI * (xer * g->dci + xei * g->dcr);
@@ -401,7 +401,6 @@ static PyObject *wave_integrals(PyObject *self, PyObject *args)
                 double c1r = tz, c1i = s1 * ty;
                 split_panel *g = sp + n_split;
                 g->q = q;
-                g->star = n_split;
                 g->dcr = c1r - pg.c2r[q];
                 g->dci = c1i - pg.c2i[q];
                 g->dkr = (c1r * nz - c1i * s1 * ny) - pg.k2r[q];

@@ -24,7 +24,7 @@ import numpy as np
 from sim.sections.exponential_integral import ExpE1Rays, taylor_table
 from sim.sections.result import ComplexArray, FloatArray
 
-KERNEL_SOURCE_VERSION: int = 1
+KERNEL_SOURCE_VERSION: int = 2
 """The version of sim/sections/_wave_kernel.c this module calls (its SOURCE_VERSION): a build older
 than the source is not used (and tests/sim/sections/test_wave_kernel.py fails to say so)."""
 

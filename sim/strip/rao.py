@@ -28,7 +28,6 @@ follows from the RMS roll velocity (see :func:`sim.strip.roll_linearisation`).
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,8 +36,7 @@ from numpy.typing import NDArray
 from sim.constants import NU_SEA_M2_S
 from sim.hull.hydrostatics import section_table
 from sim.roll_damping import RollDampingHull, simplified_ikeda_validity
-from sim.strip.section_database import SectionDatabase, build_section_database, encounter_frequency_range
-import sim.strip.section_database as section_database
+from sim.strip.section_database import SectionDatabase, build_section_database, encounter_frequency_range, thread_map
 from sim.strip.excitation import diffraction_forces, diffraction_products, excitation_kernels
 from sim.strip.stf import (FORM_FACTOR, SURGE_ADDED_MASS_FRACTION, NodeIntegrals, StripGeometry, complex_added_mass,
                            mass_matrix, node_integrals, restoring_matrix, strip_geometry)
@@ -267,14 +265,7 @@ class StripModel(StripRollDamping):
                 out[cells] = np.linalg.solve(z, rhs)[..., 0]
 
         # the chunks write disjoint cells: side by side in threads (numpy and LAPACK release the GIL)
-        jobs = list(enumerate(range(0, pairs.shape[0], PAIR_CHUNK)))
-        n_threads = min(section_database.SECTION_THREADS, len(jobs))
-        if n_threads > 1:
-            with ThreadPoolExecutor(n_threads) as pool:
-                list(pool.map(lambda job: chunk(*job), jobs))
-        else:
-            for job in jobs:
-                chunk(*job)
+        thread_map(lambda job: chunk(*job), list(enumerate(range(0, pairs.shape[0], PAIR_CHUNK))))
         if not np.all(np.isfinite(out)):
             raise FloatingPointError("non-finite RAO: the equations of motion are singular for some cell")
         return (out, resp) if with_roll_response else out

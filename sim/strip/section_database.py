@@ -21,6 +21,7 @@ from __future__ import annotations
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import Callable, Sequence, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -32,6 +33,8 @@ from sim.sections.result import SectionHydrodynamics
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
+T = TypeVar("T")
+R = TypeVar("R")
 
 SECTION_METHODS = ("closefit", "lewis")
 SECTION_THREADS: int = min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1))
@@ -39,6 +42,18 @@ SECTION_THREADS: int = min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched
 (omega, heading) pairs (sim.strip.rao): the compiled panel integrals, LAPACK and numpy's loops run
 without the GIL, so FV2's database is 1.4 times faster in wall time on two cores and its table 1.6
 times, the same results bit for bit (tests/sim/strip/test_strip_database.py)."""
+
+
+def thread_map(fn: Callable[[T], R], items: Sequence[T], threads: int | None = None) -> list[R]:
+    """[fn(x) for x in items], in up to ``threads`` threads (default SECTION_THREADS, read at the call),
+    in order; in this thread when one is enough. fn must not share mutable state between items."""
+    n = max(1, min(SECTION_THREADS if threads is None else int(threads), len(items)))
+    if n == 1:
+        return [fn(x) for x in items]
+    with ThreadPoolExecutor(n) as pool:
+        return list(pool.map(fn, items))
+
+
 DEFAULT_GRID_POINTS: int = 40
 """Resolution of the omega_e grid: the spacing in ln omega_e of 40 points over the range, kept above
 the low-frequency crossover; cubic interpolation is within about 1 % of the peak of each coefficient
@@ -170,12 +185,7 @@ def build_section_database(hull: Hull, omega_min: float, omega_max: float, *, me
 
         return lewis_section_from_contour(y, z, grid, rho=rho_kg_m3)
 
-    n_threads = max(1, min(SECTION_THREADS if threads is None else int(threads), len(contours)))
-    if n_threads > 1:
-        with ThreadPoolExecutor(n_threads) as pool:
-            solved = dict(zip(contours, pool.map(solve, contours.values())))
-    else:
-        solved = {key: solve(c) for key, c in contours.items()}
+    solved = dict(zip(contours, thread_map(solve, list(contours.values()), threads)))
     results: list[SectionHydrodynamics] = []
     warnings: list[str] = []
     for s, key in zip(hull.sections, keys):

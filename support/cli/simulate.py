@@ -152,12 +152,11 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     sea = _sea_within_nyquist(systems, args, disc, dt, speed, vessel.gravity_m_s2)
     comps = sea.components[0]
     model = StripModel(vessel, section_method=args.method)
-    from sim.strip.resonance_grid import refined_grid_for
+    from sim.strip.resonance_grid import refined_grid_for, roll_band_of_basis
+    from support.runtime.sea_notes import sparse_roll_band_notes
 
     grid = refined_grid_for(model, basis_omega(float(comps.omega.min()), float(comps.omega.max())))
     basis = RaoBasis.build(model, speeds_m_s=np.array([speed]), omega=grid, heading_step_deg=BASIS_HEADING_STEP_DEG)
-    from sim.strip.resonance_grid import roll_band_of_basis
-    from support.runtime.sea_notes import sparse_roll_band_notes
 
     for line in sparse_roll_band_notes(sea.components, roll_band_of_basis(basis, speed), ["the sea"]):
         print(line, file=sys.stderr)
